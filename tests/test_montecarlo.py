@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 
@@ -79,17 +78,11 @@ def test_a_trial_is_reproducible_from_its_seed_and_independent_of_the_count():
 
 @pytest.mark.slow
 def test_the_swerve_lifter_drifts_with_steering_encoder_error():
-    """The paper's waste-bin demo: misaligned steering makes the lifter drift (§V-B1).
-
-    With the third-party wheel radius the lifter's wheel modules rest on their
-    bodies (their wheels do not reach the floor), so this study gives the
-    wheels a radius that clears the 78 mm body, as a caller-given parameter."""
+    """The paper's waste-bin demo: misaligned steering makes the lifter drift (§V-B1)."""
     config = LIB.configuration("swerveLifter")
     behavior = LIB.behavior("swerveLifter", "drive")
-    params = dataclasses.replace(DEFAULT, module=dataclasses.replace(DEFAULT.module,
-                                                                     wheel_radius=0.042))
     steps = []
-    result = monte_carlo(config, behavior, 3, params=params,
+    result = monte_carlo(config, behavior, 3, params=DEFAULT,
                          uncertainty=Uncertainty(math.radians(6.0), (Joint.PAN,)),
                          criteria=SuccessCriteria(max_drift=0.02, intact=False), seed=3,
                          duration=2.5, method=IntervalMethod.CLOPPER_PEARSON,
