@@ -14,7 +14,6 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ltlsynth.errors import Pos, SpecError
-from ltlsynth.ltlmop import load as read_ltlmop
 from ltlsynth.slugsin import read_slugsin
 from ltlsynth.spec import Spec
 from ltlsynth.structuredslugs import read_structuredslugs
@@ -22,6 +21,14 @@ from ltlsynth.structuredslugs import read_structuredslugs
 __all__ = ["LOADERS", "load_spec", "read_text", "register_loader"]
 
 Loader = Callable[[Path], Spec]
+
+
+def read_ltlmop(path: Path) -> Spec:
+    """An LTLMoP project (``.spec``); imported on first use, since maps need shapely and lark."""
+    from ltlsynth.ltlmop import load
+
+    return load(path)
+
 
 #: suffix (lower case, with the dot) -> loader; ``.structureslugs`` is a misspelling
 #: that occurs in slugs' own examples.
