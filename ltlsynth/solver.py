@@ -83,8 +83,9 @@ class Options:
     early_exit: bool = True
     recycle: bool = True
     cpre: CpreMethod = CpreMethod.PARTITIONED
-    #: a cluster of sys_trans conjuncts grows up to this many BDD nodes
-    cluster_nodes: int = 5000
+    #: a cluster of sys_trans conjuncts grows up to this many BDD nodes (20,000 halves
+    #: amba 7-8, genbuf 48-56 and vmcai08 amba 4 against 5,000; see benchmarks/gr1_series.py)
+    cluster_nodes: int = 20000
     #: quantify the parts of the target that stay fixed in the X loops (goal, Y) once per Y
     #: step, and only the X part in each X step (exists distributes over or)
     split: bool = True
@@ -228,7 +229,8 @@ class ControllablePredecessor:
     :meth:`forall_env` the environment's (``forall x'. env_trans -> E``).
     """
 
-    def __init__(self, c: Compiled, method: CpreMethod, cluster_nodes: int = 5000):
+    def __init__(self, c: Compiled, method: CpreMethod,
+                 cluster_nodes: int = Options.cluster_nodes):
         self.c = c
         self.m: Manager = c.manager
         self.method = method
