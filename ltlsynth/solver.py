@@ -429,14 +429,18 @@ class _Solver:
 
     def _goal(self, j: int, z: Function, previous: GoalLayers | None
               ) -> tuple[Function, GoalLayers]:
-        """``mu Y. \\/_i nu X. cpre((g_j & Z') | Y' | (!a_i & X'))`` in ``Z``, with layers."""
+        """``mu Y. \\/_i nu X. cpre((g_j & Z') | Y' | (!a_i & X'))`` in ``Z``, with layers.
+
+        With ``Options.split`` the parts of the target that stay fixed in the X loops
+        (goal, Y) are quantified once per Y step and joined to the environment's half;
+        without it the whole target is quantified in every X step."""
         m, c, cp, opt = self.m, self.c, self.cpre, self.options
         self.it.goal_fixpoints += 1
         zp = c.prime(z)
         g = self.goals[j]
         if not opt.split:
-            return self._goal_unsplit(j, z, zp, previous)
-        if self.goal_is_state[j]:
+            to_goal = g & zp
+        elif self.goal_is_state[j]:
             if self._to_z is None or self._to_z[0] != z:
                 self._to_z = (z, cp.exists_sys(zp))  # shared by the state goals while Z stays
             to_goal = g & self._to_z[1]
@@ -449,19 +453,24 @@ class _Solver:
         while True:
             self.it.y_steps += 1
             self._report(j, r, z)
-            base = to_goal if r == 0 else to_goal | cp.exists_sys(c.prime(y))
-            # the environment's half applied to the part that stays fixed in the X loops
-            not_env_or_base = cp.not_env_trans | base
+            if opt.split:
+                base = to_goal if r == 0 else to_goal | cp.exists_sys(c.prime(y))
+                # the environment's half applied to the part that stays fixed in the X loops
+                not_env_or_base, target = cp.not_env_trans | base, None
+            else:
+                not_env_or_base = cp.not_env_trans
+                target = to_goal if r == 0 else to_goal | c.prime(y)
             new_y = y
             xs_r: list[Function] = []
             for i, na in enumerate(self.not_assumptions):
                 if self.trivial_assumption[i]:
-                    x = z & self._forall_env(not_env_or_base, m.false)
+                    e = m.false if target is None else cp.exists_sys(target)
+                    x = z & self._forall_env(not_env_or_base, e)
                 else:
                     start = z
                     if opt.recycle and previous is not None and previous.xs:
                         start = z & previous.xs[min(r, len(previous.xs) - 1)][i]
-                    x = self._nu_x(start, z, na, not_env_or_base)
+                    x = self._nu_x(start, z, na, not_env_or_base, target)
                 xs_r.append(x)
                 new_y = new_y | x
             r += 1
@@ -474,44 +483,6 @@ class _Solver:
         # they seed the recycling of later steps
         return y, GoalLayers(ys, xs)
 
-    def _goal_unsplit(self, j: int, z: Function, zp: Function, previous: GoalLayers | None
-                      ) -> tuple[Function, GoalLayers]:
-        """:meth:`_goal` with the whole target quantified in every ``X`` step (``split=False``)."""
-        m, c, cp, opt = self.m, self.c, self.cpre, self.options
-        to_goal = self.goals[j] & zp
-        y = m.false
-        ys: list[Function] = []
-        xs: list[list[Function]] = []
-        r = 0
-        while True:
-            self.it.y_steps += 1
-            self._report(j, r, z)
-            target = to_goal if r == 0 else to_goal | c.prime(y)
-            new_y = y
-            xs_r: list[Function] = []
-            for i, na in enumerate(self.not_assumptions):
-                if self.trivial_assumption[i]:
-                    x = z & self._forall_env(cp.not_env_trans, cp.exists_sys(target))
-                else:
-                    x = z
-                    if opt.recycle and previous is not None and previous.xs:
-                        x = z & previous.xs[min(r, len(previous.xs) - 1)][i]
-                    while True:
-                        e = cp.exists_sys(target | (na & c.prime(x)))
-                        new = z & self._forall_env(cp.not_env_trans, e)
-                        if new == x:
-                            break
-                        x = new
-                xs_r.append(x)
-                new_y = new_y | x
-            r += 1
-            xs.append(xs_r)
-            if new_y == y:
-                break
-            y = new_y
-            ys.append(y)
-        return y, GoalLayers(ys, xs)
-
     def _forall_env(self, not_env_or_base: Function, e: Function) -> Function:
         """``forall x'. !env_trans | base | e``."""
         self.it.x_steps += 1
@@ -521,17 +492,18 @@ class _Solver:
         return self.m.or_forall(not_env_or_base, e, self.cpre.xnext)
 
     def _nu_x(self, start: Function, z: Function, not_a: Function,
-              not_env_or_base: Function) -> Function:
-        """``nu X. Z & cpre(base | (!a & X'))`` from ``start`` (an upper bound)."""
+              not_env_or_base: Function, target: Function | None = None) -> Function:
+        """``nu X. Z & cpre(base | target | (!a & X'))`` from ``start`` (an upper bound);
+        ``target`` (unsplit) is quantified with ``X'``, ``base`` is already joined."""
         c, cp = self.c, self.cpre
         x = start
         while True:
-            e = cp.exists_sys(not_a & c.prime(x))
+            step = not_a & c.prime(x)
+            e = cp.exists_sys(step if target is None else target | step)
             new = z & self._forall_env(not_env_or_base, e)
             if new == x:
                 return x
             x = new
-
 
 def solve(
     compiled: Compiled,

@@ -10,8 +10,11 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import signal
 import sys
+import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -131,3 +134,23 @@ class Progress:
         if done >= total:
             self.stream.write("\n")
         self.stream.flush()
+
+
+def serve(seconds: float | None, tick: Callable[[], None] | None = None,
+          period: float = 0.05) -> None:
+    """Block until Ctrl-C, SIGTERM or ``seconds`` (``None``: no limit), calling ``tick``
+    every ``period`` seconds meanwhile; the previous signal handlers are restored."""
+    stop = threading.Event()
+    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT,
+                                                                     signal.SIGTERM)}
+    deadline = None if seconds is None else time.monotonic() + seconds
+    try:
+        if tick is None:
+            stop.wait(seconds)
+            return
+        while not stop.is_set() and (deadline is None or time.monotonic() < deadline):
+            tick()
+            stop.wait(period)
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)

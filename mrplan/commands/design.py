@@ -12,10 +12,7 @@ stdout. Serves until Ctrl-C or ``--serve S`` seconds.
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
-import threading
-import time
 
 from mrplan.commands._sim_common import (
     add_library_argument,
@@ -23,6 +20,7 @@ from mrplan.commands._sim_common import (
     load,
     parse_params,
     resolve,
+    serve,
 )
 from mrplan.errors import UsageError
 from mrplan.io import emit_json
@@ -68,18 +66,11 @@ def run(args: argparse.Namespace) -> int:
     print(f"mrplan design: {meshcat.web_url()}", file=out, flush=True)
     print(f"designing {target.configuration.name}: {len(session.joints)} joint sliders; "
           f"Save writes into {args.out}", file=out, flush=True)
-    stop = threading.Event()
-    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT,
-                                                                     signal.SIGTERM)}
-    deadline = None if args.serve is None else time.monotonic() + args.serve
-    try:
-        while not stop.is_set() and (deadline is None or time.monotonic() < deadline):
-            for event in session.poll():
-                print(f"  {event}", file=out, flush=True)
-            stop.wait(0.05)
-    finally:
-        for s, h in previous.items():
-            signal.signal(s, h)
+    def tick() -> None:
+        for event in session.poll():
+            print(f"  {event}", file=out, flush=True)
+
+    serve(args.serve, tick)
     if session.states and session.last_save is None:
         print(f"{len(session.states)} recorded state(s) were not saved", file=out)
     emit_json({"url": meshcat.web_url(), "configuration": session.config.name,

@@ -10,10 +10,7 @@ behaviors that does the same.
 from __future__ import annotations
 
 import argparse
-import signal
 import sys
-import threading
-import time
 from dataclasses import dataclass
 
 from library.model import joint_names
@@ -24,6 +21,7 @@ from mrplan.commands._sim_common import (
     load,
     parse_params,
     resolve,
+    serve,
 )
 from mrplan.errors import UsageError
 from mrplan.io import emit_json
@@ -56,18 +54,6 @@ class ViewResult:
     configuration: str
     behavior: str | None
     simulation: object | None
-
-
-def wait(seconds: float | None) -> None:
-    """Block until Ctrl-C, SIGTERM or ``seconds``."""
-    stop = threading.Event()
-    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT,
-                                                                     signal.SIGTERM)}
-    try:
-        stop.wait(seconds)
-    finally:
-        for s, h in previous.items():
-            signal.signal(s, h)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -114,24 +100,18 @@ def run(args: argparse.Namespace) -> int:
     print("serving; Ctrl-C to stop" if args.serve is None else
           f"serving for {args.serve:g} s", file=out, flush=True)
     if not buttons:
-        wait(args.serve)
+        serve(args.serve)
         return 0
-    stop = threading.Event()
-    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT,
-                                                                     signal.SIGTERM)}
-    deadline = None if args.serve is None else time.monotonic() + args.serve
-    try:
-        while not stop.is_set() and (deadline is None or time.monotonic() < deadline):
-            for name, (b, seen) in list(buttons.items()):
-                clicks = meshcat.GetButtonClicks(name)
-                if clicks > seen:
-                    buttons[name] = (b, clicks)
-                    scene.delete()
-                    r = play(config, b, meshcat, params, terrain=terrain,
-                             duration=args.duration)
-                    print(f"  {r.summary()}", file=out, flush=True)
-            stop.wait(0.05)
-    finally:
-        for sig, h in previous.items():
-            signal.signal(sig, h)
+
+    def tick() -> None:
+        for name, (b, seen) in list(buttons.items()):
+            clicks = meshcat.GetButtonClicks(name)
+            if clicks > seen:
+                buttons[name] = (b, clicks)
+                scene.delete()
+                r = play(config, b, meshcat, params, terrain=terrain,
+                         duration=args.duration)
+                print(f"  {r.summary()}", file=out, flush=True)
+
+    serve(args.serve, tick)
     return 0
